@@ -1,0 +1,1 @@
+"""``wheelrail geometry``: (to be written)."""

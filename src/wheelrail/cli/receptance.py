@@ -1,0 +1,1 @@
+"""``wheelrail receptance``: (to be written)."""

@@ -1,0 +1,1 @@
+"""``wheelrail reproduce``: (to be written)."""

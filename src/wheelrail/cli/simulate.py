@@ -1,0 +1,1 @@
+"""``wheelrail simulate``: (to be written)."""

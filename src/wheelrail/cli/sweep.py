@@ -1,0 +1,1 @@
+"""``wheelrail sweep``: (to be written)."""
