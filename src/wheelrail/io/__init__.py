@@ -13,6 +13,7 @@ from wheelrail.io._results import (
     write_csv,
     write_json,
     write_netcdf,
+    write_simulation,
     write_text,
 )
 
@@ -27,5 +28,6 @@ __all__ = [
     "write_csv",
     "write_json",
     "write_netcdf",
+    "write_simulation",
     "write_text",
 ]

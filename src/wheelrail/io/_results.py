@@ -87,3 +87,23 @@ def provenance(params: Parameters | None = None, **settings: Any) -> dict[str, s
     if settings:
         attrs["settings_json"] = json.dumps(settings, default=str)
     return attrs
+
+
+def write_simulation(out_dir: str | Path, sim: Any) -> None:
+    """Write a :class:`wheelrail.solve.Simulation`: ``timeseries.csv``, ``summary.json``,
+    ``simulation.nc`` (each atomically; ``summary.json`` last, so its presence marks a
+    complete output folder)."""
+    out = Path(out_dir)
+    ds = sim.dataset
+    write_csv(out / "timeseries.csv", {
+        "time_s": ds["time"].values,
+        "position_m": ds["position"].values,
+        "contact_force_n": ds["contact_force"].values,
+        "wheel_displacement_m": ds["wheel_displacement"].values,
+        "rail_displacement_m": ds["rail_displacement"].values,
+        "equivalent_roughness_m": ds["equivalent_roughness"].values,
+        "hertz_constant_n_per_m1p5": ds["hertz_constant"].values,
+        "in_analysis_window": ds["in_analysis_window"].values,
+    })
+    write_netcdf(out / "simulation.nc", ds)
+    write_json(out / "summary.json", sim.summary)
