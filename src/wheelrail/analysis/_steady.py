@@ -70,7 +70,7 @@ class SteadyState:
     period_samples: int | None
     """Samples per period (None: no exact period; the window is analysed as a whole)."""
     summary: dict[str, object]
-    """mean/max/min/effective force, contact-loss fraction, period, harmonics, steady-state change."""
+    """Mean, max, min and effective force, contact-loss fraction, period, harmonics."""
 
 
 def analyse_steady_state(Q: NDArray, Q0: float, dt: float, n_per_bay: int,

@@ -34,7 +34,7 @@ DEFAULT_FMAX = 2872.0
 DEFAULT_MEMORY = 0.050
 """Memory length T_m [s] of the track Green matrix (physics.md §5.3)."""
 DECAY_WARN_FRACTION = 0.01
-"""Warn when |G| in the last 10 % of the memory exceeds this fraction of its peak (physics.md §5.3)."""
+"""Warn when |G| in the last 10 % of the memory exceeds this fraction of its peak (§5.3)."""
 
 
 class GreenTruncationWarning(UserWarning):
@@ -97,7 +97,11 @@ class GreenMatrix:
     S : ndarray (N_d, K+1)
         Receiver-indexed weights [m/N]: the rail displacement under the wheel
         when it is at bay position ``q`` is ``Σ_k S[q, k] Q_{n−k}``, with
-        ``S[q, k] = Δt · g(x_q, x_q − kΔx, kΔt)`` (rectangle rule, ``S[:, 0] = 0``).
+        ``S[q, 0] = Δt² G_q'(0)/12`` and ``S[q, k] = Δt · G_q(kΔt)`` for ``k ≥ 1``,
+        where ``G_q(τ) = g(x_q, x_q − Vτ, τ)``: the trapezoidal rule (``G_q(0) = 0``)
+        plus its Euler–Maclaurin end correction ``−Δt²/12 [h']_0^T`` for
+        ``h(τ) = G_q(τ) Q(t − τ)``, which makes the convolution second-order
+        accurate in Δt (``h'(0) = G_q'(0) Q(t)``; ``h'(T) ≈ 0`` by self-damping).
     speed : float
         V [m/s].
     step : float
@@ -203,6 +207,9 @@ def track_green_matrix(params: Parameters, speed: float, step: float, *,
     omega = 2.0 * np.pi * f
     waves = floquet_waves(params, omega, model)
     a, W = _bay_fields(waves, Nd, dx, model)
+    # G_q'(0) = ∂g(x_q, x_q, t)/∂t at t = 0 (∂g/∂x' vanishes there since g(·, ·, 0) = 0).
+    point = np.sum(a * W, axis=-1)  # α(x_q, x_q, ω), (nf, Nd)
+    slope0 = -(2.0 / np.pi) * ((wt * omega) @ point.imag)
     # Right-going wave displacement at receiver samples m = p + k (m // Nd bays further on).
     half = waves.n // 2
     G = np.empty((Nd, K + 1))
@@ -237,5 +244,6 @@ def track_green_matrix(params: Parameters, speed: float, step: float, *,
     q = np.arange(Nd)
     k = np.arange(K + 1)
     S = G[(q[:, None] - k[None, :]) % Nd, k[None, :]] * dt
+    S[:, 0] = dt**2 * slope0 / 12.0
     return GreenMatrix(S=np.ascontiguousarray(S), speed=V, step=dx, dt=dt,
                        memory=K * dt, tail_fraction=tail_fraction)

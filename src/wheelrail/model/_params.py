@@ -44,7 +44,7 @@ class Rail(_Frozen):
     kappa: float = _q("1", "shear coefficient κ", lt=1.0 + 1e-12)
     rho: float = _q("kg/m^3", "density ρ (rotary inertia ρI)")
     S: float = _q("m^2", "cross-section area S")
-    I: float = _q("m^4", "second moment of area I")  # noqa: E741
+    I: float = _q("m^4", "second moment of area I")
     h: float = _q("m", "distance h from the neutral axis down to the rail foot", ge=0.0)
 
     @property

@@ -2,12 +2,13 @@
 
 At step ``n`` (wheel centre at ``x_n``, bay sample ``q = (q0 + n) mod N_d``):
 
-1. history part of the rail displacement ``w_n = Σ_{k≥1} S[q, k] Q_{n−k}``
-   (the rectangle rule has no ``Q_n`` term because ``g(0) = 0``);
+1. rail displacement under the wheel ``w_n = Σ_{k≥1} S[q, k] Q_{n−k} + S[q, 0] Q_n``
+   (the ``Q_n`` weight is the end correction of the trapezoidal convolution);
 2. wheel ``M_w z̈ = Q0 − Q`` by Newmark's average-acceleration rule, so that
    ``z_n = z_pred + Δt²/(4M_w) (Q0 − Q_n)``;
-3. contact ``Q_n = C_H,n <z_n − w_n − Δr_n>^{3/2}``, one scalar implicit
-   equation solved by :func:`wheelrail.contact.solve_contact_force`.
+3. contact ``Q_n = C_H,n <z_n − w_n − Δr_n>^{3/2}``: with ``z_n`` and ``w_n``
+   affine in ``Q_n`` one scalar implicit equation, solved by
+   :func:`wheelrail.contact.solve_contact_force`.
 
 :func:`run_kernel_numpy` is the plain-numpy reference; :func:`run_kernel` the
 numba-compiled twin with the same signature (held equal by a test).
@@ -45,10 +46,11 @@ def _make_kernel(solve: Callable[[float, float, float], float], dot: Callable[..
         for n in range(n_steps):
             q = (q0 + n) % Nd
             # w_n = sum_k S[q, k] Q[K + n - k], k = 1..K
-            w = dot(S[q, 1:], Q[n:K + n][::-1])
+            w_hist = dot(S[q, 1:], Q[n:K + n][::-1])
             z_pred = z + dt * v + 0.25 * dt * dt * a
-            delta0 = z_pred + b * Q0 - w - delta_r[n]
-            qn = solve(delta0, b, c_h[n])
+            delta0 = z_pred + b * Q0 - w_hist - delta_r[n]
+            qn = solve(delta0, b + S[q, 0], c_h[n])
+            w = w_hist + S[q, 0] * qn
             a_new = (Q0 - qn) / M_w
             v = v + 0.5 * dt * (a + a_new)
             z = z_pred + 0.25 * dt * dt * a_new

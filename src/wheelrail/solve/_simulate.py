@@ -190,7 +190,7 @@ def simulate(params: Parameters, speed: float, *, roughness: RoughnessProfile | 
         K = gm.n_memory
         if start == "static":
             q_hist = np.full(K, wheel.Q0)
-            w0 = float(gm.S[0, 1:].sum() * wheel.Q0)
+            w0 = float(gm.S[0].sum() * wheel.Q0)
             z0, a0 = w0 + delta_r[0] + (wheel.Q0 / c_h[0]) ** (2.0 / 3.0), 0.0
         else:
             q_hist = np.zeros(K)
