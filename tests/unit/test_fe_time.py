@@ -12,6 +12,8 @@ from wheelrail.model import Parameters
 
 C_H = 1.0e11
 """A Hertz constant of the seed paper's order [N/m^1.5]."""
+Q_SCALE = 1e5
+"""Force scale [N] (static load) for absolute tolerances."""
 TWIN_TOL = 1e-12
 """numba kernel vs numpy reference: same arithmetic, equal to round-off (STYLE habit 13)."""
 
@@ -28,10 +30,7 @@ def _bump(x: np.ndarray) -> np.ndarray:
 def _hertz_consistent(Q: np.ndarray, zw: np.ndarray, w: np.ndarray, dr: np.ndarray) -> None:
     """Every step satisfies Q = C_H <z_w - w - Δr>^{3/2} (physics.md §2.5)."""
     delta = np.maximum(zw - w - dr, 0.0)
-    assert np.allclose(Q, C_H * delta**1.5, rtol=1e-9, atol=1e-9 * params_q0)
-
-
-params_q0 = 1e5  # N, scale of the force for absolute tolerances
+    assert np.allclose(Q, C_H * delta**1.5, rtol=1e-9, atol=1e-9 * Q_SCALE)
 
 
 @pytest.mark.parametrize("start", ["static", "rest"])

@@ -92,7 +92,7 @@ def test_case_key_is_stable_and_sensitive() -> None:
 
 
 def test_unknown_simulate_option_is_an_error() -> None:
-    with pytest.raises(ParameterError, match="unknown simulate option.*roughness"):
+    with pytest.raises(ParameterError, match=r"unknown simulate option.*roughness"):
         case_key(PARAMS, SweepCase(29.0), {"roughness": None})
 
 

@@ -72,7 +72,7 @@ def test_sigkill_then_rerun_gives_the_same_table_without_recomputing(
     assert not (out / "sweep.csv").exists()
 
     proc = start(out, log)
-    stdout, stderr = proc.communicate(timeout=120)
+    _, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 0, stderr.decode()
     assert f"{len(kept)} already done, {N_POINTS - len(kept)} to compute" in stderr.decode()
     after = snapshot(out / "points")

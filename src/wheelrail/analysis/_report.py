@@ -713,7 +713,7 @@ def _fig_3_4(ctx: BuildContext) -> FigureOutput:
 
 @figure_builder("3.5", "Effect of the wheel radius on the spectrum (80 mm / 20 µm, 42 m/s)")
 def _fig_3_5(ctx: BuildContext) -> FigureOutput:
-    from wheelrail.plot._sweep import plot_spectrum_ratio
+    from wheelrail.plot import plot_spectrum_ratio
 
     speed, corrugation = FIG_3_4
     with_r = ctx.simulate(speed, corrugation)

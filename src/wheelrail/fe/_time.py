@@ -17,8 +17,9 @@ wheel displacement is affine in ``Q_n`` too, and each step reduces to the
 scalar Hertz equation ``Q = C_H <δ0 - bQ>^{3/2}`` solved by
 :func:`wheelrail.contact.solve_contact_force`.
 
-Cost per step: one sparse triangular solve (the predictor) and a few vector
-operations; ``g_n`` is a combination of the 4 columns of ``K_eff⁻¹`` of the
+Cost per step: one banded Cholesky solve (the predictor), two sparse products
+and a few vector operations, all in one numba loop (:mod:`wheelrail.fe._kernel`;
+:func:`reference_moving_contact` is its plain-numpy twin); ``g_n`` is a combination of the 4 columns of ``K_eff⁻¹`` of the
 loaded element's nodal d.o.f., computed once per node as the wheel reaches it.
 """
 
@@ -41,8 +42,11 @@ from wheelrail.model import Parameters, TrackModel
 DEFAULT_TIME_ELEMENTS_PER_BAY = 8
 """Default beam elements per bay of the time integration (L_e = 75 mm for d = 0.6 m).
 
-Changes the effective contact force by < 1 % against 16 and 32 elements per
-bay (tests/validation/test_fe_time.py)."""
+Measured change of the effective contact force against finer meshes: 0.01 % at
+29 m/s (8 vs 16 and 32 elements per bay), 0.5 % at 60 m/s (8 vs 24), see
+tests/validation/test_fe_moving_load.py. The residual element-passing line (physics.md
+§12) left after the in-series local correction is ~15 N at 29 m/s and ~70 N at
+60 m/s (it grows like V² and does not shrink with L_e, it only moves to V/L_e)."""
 
 END_BAYS = 40
 """Bays of track between the wheel's run and each free end when the model is sized automatically.
@@ -193,7 +197,9 @@ def _integrate(track: FETrack, params: Parameters, x: NDArray[np.float64],
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Set up the Newmark recursion and run ``kernel`` (default: the numba one)."""
     if kernel is None:
-        from wheelrail.fe._kernel import newmark_moving_contact as kernel
+        from wheelrail.fe._kernel import newmark_moving_contact
+
+        kernel = newmark_moving_contact
     K, C, M = track.K, track.C, track.M
     a0, a1 = 4.0 / dt**2, 2.0 / dt
     # K_eff is symmetric positive definite and banded: one banded Cholesky factorisation

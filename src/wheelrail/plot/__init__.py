@@ -7,7 +7,11 @@ from wheelrail.plot._receptance import (
     plot_model_comparison,
     plot_receptances,
 )
-from wheelrail.plot._sweep import plot_effective_force_vs_speed, plot_force_vs_amplitude
+from wheelrail.plot._sweep import (
+    plot_effective_force_vs_speed,
+    plot_force_vs_amplitude,
+    plot_spectrum_ratio,
+)
 from wheelrail.plot._timeseries import (
     plot_contact_force,
     plot_displacements,
@@ -28,4 +32,5 @@ __all__ = [
     "plot_receptances",
     "plot_simulation",
     "plot_spectrum",
+    "plot_spectrum_ratio",
 ]
