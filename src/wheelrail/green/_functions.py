@@ -210,26 +210,34 @@ def track_green_matrix(params: Parameters, speed: float, step: float, *,
     # G_q'(0) = ∂g(x_q, x_q, t)/∂t at t = 0 (∂g/∂x' vanishes there since g(·, ·, 0) = 0).
     point = np.sum(a * W, axis=-1)  # α(x_q, x_q, ω), (nf, Nd)
     slope0 = -(2.0 / np.pi) * ((wt * omega) @ point.imag)
-    # Right-going wave displacement at receiver samples m = p + k (m // Nd bays further on).
+    # Right-going wave displacement at receiver samples m = p + k (m // Nd bays further on):
+    # psi[f, m, i] = λ_i^(m // Nd) W[f, m mod Nd, i].
     half = waves.n // 2
+    M = Nd + K
+    n_bays = -(-M // Nd)
+    lam_pow = waves.lam[:, None, :half] ** np.arange(n_bays)[None, :, None]  # (nf, bays, half)
+    psi = (lam_pow[:, :, None, :] * W[:, None, :, :]).reshape(omega.size, -1, half)[:, :M]
+    tp = np.arange(Nd) * dt
+    tm = np.arange(M) * dt
+    # sin ω(m−p)Δt = sin ωmΔt cos ωpΔt − cos ωmΔt sin ωpΔt, so that
+    # Σ_f,i Im(a ψ) sin ω(m−p)Δt = Im(L @ R) with L = [a cos, −a sin], R = [ψ sin; ψ cos].
+    L = np.concatenate([a * np.cos(np.outer(omega, tp))[:, :, None],
+                        -a * np.sin(np.outer(omega, tp))[:, :, None]], axis=0)
+    L = L.transpose(1, 0, 2).reshape(Nd, -1)  # (Nd, 2 nf half)
+    R = np.concatenate([psi * (wt[:, None] * np.sin(np.outer(omega, tm)))[:, :, None],
+                        psi * (wt[:, None] * np.cos(np.outer(omega, tm)))[:, :, None]], axis=0)
+    R = R.transpose(0, 2, 1).reshape(-1, M)  # (2 nf half, M)
+    # Im(L @ R) = Re L @ Im R + Im L @ Re R, as one real product per block of sources.
+    Lr = np.concatenate([L.real, L.imag], axis=1)
+    Rr = np.concatenate([R.imag, R.real], axis=0)
+    del L, R, psi
     G = np.empty((Nd, K + 1))
+    lags = np.arange(K + 1)
     for p0 in range(0, Nd, _ROW_BLOCK):
-        p = np.arange(p0, min(Nd, p0 + _ROW_BLOCK))
-        m = np.arange(p[0], p[-1] + K + 1)
-        psi = (waves.lam[:, None, :half] ** (m // Nd)[None, :, None]) * W[:, m % Nd, :]
-        cp, sp = np.cos(np.outer(omega, p * dt)), np.sin(np.outer(omega, p * dt))
-        cm, sm = np.cos(np.outer(omega, m * dt)), np.sin(np.outer(omega, m * dt))
-        ab = a[:, p]
-        A1 = (ab * cp[:, :, None]).transpose(1, 0, 2).reshape(p.size, -1)
-        A2 = (ab * sp[:, :, None]).transpose(1, 0, 2).reshape(p.size, -1)
-        B1 = (psi * (wt[:, None] * sm)[:, :, None]).transpose(0, 2, 1).reshape(-1, m.size)
-        B2 = (psi * (wt[:, None] * cm)[:, :, None]).transpose(0, 2, 1).reshape(-1, m.size)
-        L = np.concatenate([A1, -A2], axis=1)
-        R = np.concatenate([B1, B2], axis=0)
-        # Im(L @ R) = Re L @ Im R + Im L @ Re R, as one real product.
-        block = np.concatenate([L.real, L.imag], axis=1) @ np.concatenate([R.imag, R.real])
-        rows = np.arange(p.size)
-        G[p] = block[rows[:, None], rows[:, None] + np.arange(K + 1)[None, :]]
+        p1 = min(Nd, p0 + _ROW_BLOCK)
+        block = Lr[p0:p1] @ Rr[:, p0:p1 + K]
+        rows = np.arange(p1 - p0)
+        G[p0:p1] = block[rows[:, None], rows[:, None] + lags[None, :]]
     G *= -2.0 / np.pi
     G[:, 0] = 0.0
     peak = np.max(np.abs(G))
