@@ -12,6 +12,8 @@ from typing import Annotated
 
 import typer
 
+from wheelrail.model import Parameters
+
 app = typer.Typer(
     name="wheelrail",
     help="Vertical dynamics of a railway wheel on a discretely supported rail (SI units).",
@@ -33,7 +35,7 @@ TrackOption = Annotated[
 OutOption = Annotated[Path, typer.Option("--out", help="Output directory (created if missing).")]
 
 
-def load_track(track: Path | None):  # type: ignore[no-untyped-def]
+def load_track(track: Path | None) -> Parameters:
     """Parameters from ``--track FILE`` or the built-in seed-paper preset."""
     from wheelrail.io import load_parameters
 

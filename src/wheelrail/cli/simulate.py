@@ -4,11 +4,15 @@ from __future__ import annotations
 
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from wheelrail.cli._app import OutOption, TrackOption, app, load_track
+
+if TYPE_CHECKING:
+    from wheelrail.contact import RoughnessProfile
+    from wheelrail.green import GreenCache
 
 
 class RoughnessKind(StrEnum):
@@ -50,7 +54,7 @@ NoCacheOption = Annotated[bool, typer.Option("--no-cache", help="Neither read no
 
 
 def make_roughness(kind: RoughnessKind, wavelength: float | None, amplitude: float | None,
-                   roughness_file: Path | None):  # type: ignore[no-untyped-def]
+                   roughness_file: Path | None) -> RoughnessProfile | None:
     """The roughness profile the options describe (None for a smooth rail)."""
     from wheelrail.contact import SineRoughness, load_roughness_csv
     from wheelrail.errors import ParameterError
@@ -69,7 +73,7 @@ def make_roughness(kind: RoughnessKind, wavelength: float | None, amplitude: flo
     return None
 
 
-def make_cache(cache_dir: Path | None, no_cache: bool):  # type: ignore[no-untyped-def]
+def make_cache(cache_dir: Path | None, no_cache: bool) -> GreenCache | None:
     """The Green-matrix cache the options describe (None with --no-cache)."""
     from wheelrail.green import GreenCache
 

@@ -99,10 +99,11 @@ def plot_simulation(sim: Simulation, out_dir: str | Path) -> list[Path]:
     paths = []
     for name, fn in (("displacements", plot_displacements),
                      ("contact_force", plot_contact_force), ("spectrum", plot_spectrum)):
-        ax = fn(sim)
+        fig = fn(sim).get_figure(root=True)
+        assert fig is not None
         path = out / f"{name}.png"
         with atomic_path(path) as tmp:
-            ax.figure.savefig(tmp, dpi=130, format="png")
-        plt.close(ax.figure)
+            fig.savefig(tmp, dpi=130, format="png")
+        plt.close(fig)
         paths.append(path)
     return paths

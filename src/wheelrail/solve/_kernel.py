@@ -80,7 +80,7 @@ def _compiled() -> Callable[..., KernelOutput]:
             s += x[i] * y[i]
         return s
 
-    return numba.njit(cache=True)(_make_kernel(solve, dot))  # type: ignore[no-any-return]
+    return numba.njit(cache=True)(_make_kernel(solve, dot))
 
 
 def run_kernel(S: NDArray, q0: int, q_hist: NDArray, z0: float, v0: float, a0: float,
