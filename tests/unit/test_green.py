@@ -14,6 +14,7 @@ from wheelrail.green import (
     samples_per_bay,
     track_green_matrix,
 )
+from wheelrail.track import receptance
 
 MATRIX_VS_DIRECT_RTOL = 1e-10
 """The Green matrix (BLAS product over separated phases) and the direct inverse transform
@@ -49,7 +50,7 @@ def test_memory_limited_by_grid_period(params):
 
 def test_matrix_equals_direct_transform(params):
     """Second method: each entry of G against the direct sine transform of α(x, x', ω)."""
-    gm = track_green_matrix(params, 40.0, 5e-3, memory=0.02, **FAST)
+    gm = track_green_matrix(params, 40.0, 5e-3, memory=0.02, static_correction=False, **FAST)
     Nd, dt, dx = gm.n_per_bay, gm.dt, gm.step
     rng = np.random.default_rng(1)
     for q, k in zip(rng.integers(0, Nd, 12), rng.integers(1, gm.n_memory + 1, 12), strict=True):
@@ -64,6 +65,20 @@ def test_matrix_equals_direct_transform(params):
         tau = 1e-8
         slope = green_function(params, q * dx - gm.speed * tau, q * dx, [tau], **FAST)[0] / tau
         assert gm.S[q, 0] == pytest.approx(dt**2 * slope / 12.0, rel=1e-5)
+
+
+def test_static_correction_is_the_missing_static_compliance(params):
+    """Corrected, the instantaneous term restores ∫g dt + S[q,0] = α(x_q, x_q, 0)."""
+    kw = {"memory": 0.02, **FAST}
+    plain = track_green_matrix(params, 40.0, 5e-3, static_correction=False, **kw)
+    corr = track_green_matrix(params, 40.0, 5e-3, **kw)
+    np.testing.assert_array_equal(plain.S[:, 1:], corr.S[:, 1:])
+    t = np.linspace(0.0, corr.memory, 4001)
+    for q in (0, corr.n_per_bay // 2):
+        x = q * corr.step
+        integral = np.trapezoid(green_function(params, x, x, t, **FAST), t)
+        static = receptance(params, [1e-3], x).real[0]
+        assert corr.S[q, 0] - plain.S[q, 0] == pytest.approx(static - integral, rel=1e-4)
 
 
 def test_sine_form_is_causal_at_zero(params):

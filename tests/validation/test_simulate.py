@@ -13,10 +13,14 @@ from wheelrail.contact import (
 from wheelrail.solve import run_kernel, simulate
 from wheelrail.track import receptance
 
-SLOW_LOAD_RTOL = 0.02
-"""A 3 m/s load (f0 = 5 Hz ≪ 48 Hz: dynamic amplification (5/48)² ≈ 1 %) against the static
-receptance; the truncated inverse transform (0–2872 Hz) makes the track ~1.3 % stiffer
-(tests/validation/test_green_functions.py measures that deficit and its convergence)."""
+SLOW_LOAD_RTOL = 1e-3
+"""A 3 m/s load against the static receptance: the moving-load effect is ~(V/c_cr)² ≈ 6e-5
+and the memory cut ~1e-4 (the static correction restores the compliance above fmax)."""
+SLOW_VARIATION_RTOL = 0.01
+"""The sleeper-to-mid-span difference of the static deflection (3 % of it) within 1 %."""
+PLAIN_RECIPE_DEFICIT = (0.005, 0.03)
+"""Without the static correction the truncated recipe's track is stiffer by the receptance
+above 2872 Hz: 1.1 % (sleeper) and 1.3 % (mid-span) measured; ~10 % of the variation."""
 CARRIER_BRACKET_RTOL = 0.05
 """The moving contact sees a receptance that varies between its above-sleeper and mid-span
 values; the frequency-domain (moving-irregularity) model at a fixed point gives those two
@@ -27,15 +31,23 @@ CONVERGENCE_RTOL = 0.01
 less than 1 %."""
 
 
-def test_slow_load_gives_static_deflection(params):
-    sim = simulate(params, 3.0, step=0.25e-3, bays=8)
+@pytest.mark.parametrize("corrected", [True, False])
+def test_slow_load_gives_static_deflection(params, corrected):
+    sim = simulate(params, 3.0, step=0.25e-3, bays=8, static_correction=corrected)
     ds = sim.dataset
     x = ds["position"].values
     d = params.sleeper.d
+    w, static = [], []
     for xi in (0.0, 0.5 * d):
         i = int(np.argmin(np.abs(x - (6 * d + xi))))
-        static = receptance(params, [1e-3], xi).real[0] * ds["contact_force"].values[i]
-        assert ds["rail_displacement"].values[i] == pytest.approx(static, rel=SLOW_LOAD_RTOL)
+        static.append(receptance(params, [1e-3], xi).real[0] * ds["contact_force"].values[i])
+        w.append(ds["rail_displacement"].values[i])
+    if corrected:
+        assert w == pytest.approx(static, rel=SLOW_LOAD_RTOL)
+        assert w[1] - w[0] == pytest.approx(static[1] - static[0], rel=SLOW_VARIATION_RTOL)
+    else:
+        for wi, si in zip(w, static, strict=True):
+            assert PLAIN_RECIPE_DEFICIT[0] < 1.0 - wi / si < PLAIN_RECIPE_DEFICIT[1]
 
 
 def test_small_corrugation_matches_moving_irregularity(params, green_cache):

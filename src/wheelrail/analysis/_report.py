@@ -664,6 +664,14 @@ def _fig_3_3(ctx: BuildContext) -> FigureOutput:
             if best is not None:
                 comparisons.append(Comparison(f"effective force at the 1/{n} sub-harmonic",
                                               None, best.y, "N"))
+            # the mechanism the paper names: harmonic n of V/d amplified by the main resonance
+            h = [m for m in find_local_maxima(v, ds[f"harmonic{n}_n"].values)
+                 if abs(m.x - centre) <= SUBHARMONIC_WINDOW * centre]
+            hbest = max(h, key=lambda m: m.y) if h else None
+            comparisons.append(Comparison(
+                f"1/{n} sub-harmonic: speed of the maximum of harmonic {n}", paper,
+                None if hbest is None else hbest.x, "m/s",
+                note=f"local maximum of the amplitude at {n}V/d, same window"))
     step = np.min(np.diff(np.sort(v))) if v.size > 1 else math.nan
     listing = ", ".join(f"{m.x:.2f} m/s ({m.y:.0f} N)" for m in maxima)
     return FigureOutput(images, [folder / "sweep.csv"], comparisons,

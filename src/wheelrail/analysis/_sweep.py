@@ -464,8 +464,10 @@ def _limit_threads(n_threads: int) -> None:
 def process_pool(workers: int | None = None) -> _ProcessPoolExecutor:
     """A local process pool for sweeps.
 
-    Uses the ``forkserver`` start method (``spawn`` where unavailable), safe
-    with numba and threaded BLAS, and gives each worker its share of cores.
+    Uses the ``spawn`` start method: safe with numba and threaded BLAS (no
+    fork of a process with threads), and each worker starts from the current
+    environment and ``sys.path`` (a ``forkserver`` keeps the environment of its
+    first start). Each worker gets its share of the cores for its threads.
 
     Parameters
     ----------
@@ -475,9 +477,8 @@ def process_pool(workers: int | None = None) -> _ProcessPoolExecutor:
     n = _default_workers() if workers is None else int(workers)
     if n < 1:
         raise ParameterError(f"workers must be >= 1, got {workers!r}")
-    method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
     return _ProcessPoolExecutor(
-        max_workers=n, mp_context=multiprocessing.get_context(method),
+        max_workers=n, mp_context=multiprocessing.get_context("spawn"),
         initializer=_limit_threads, initargs=(max(1, _default_workers() // n),))
 
 

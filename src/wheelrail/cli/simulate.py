@@ -102,6 +102,9 @@ def simulate(
     solver: Annotated[SolverKind, typer.Option(help="Track response.")] = SolverKind.green,
     model: Annotated[ModelKind, typer.Option(help="Track model.")] = ModelKind.full,
     memory: Annotated[float, typer.Option(help="Green-matrix memory [ms].")] = 50.0,
+    no_static_correction: Annotated[bool, typer.Option(
+        "--no-static-correction", help="The seed paper's plain truncated Green functions "
+        "(no quasi-static compliance above fmax).")] = False,
     cache_dir: CacheDirOption = None,
     no_cache: NoCacheOption = False,
 ) -> None:
@@ -114,7 +117,8 @@ def simulate(
     sim = run(params, speed, roughness=profile, wheel_radius=not no_wheel_radius,
               variable_hertz=not constant_hertz, step=None if step is None else step * 1e-3,
               start=start.value, bays=bays, solver=solver.value,
-              cache=make_cache(cache_dir, no_cache), memory=memory * 1e-3, model=model.value)
+              cache=make_cache(cache_dir, no_cache), memory=memory * 1e-3, model=model.value,
+              static_correction=not no_static_correction)
     write_simulation(out, sim)
     from wheelrail.plot import plot_simulation
 

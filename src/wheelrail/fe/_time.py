@@ -19,8 +19,9 @@ scalar Hertz equation ``Q = C_H <δ0 - bQ>^{3/2}`` solved by
 
 Cost per step: one banded Cholesky solve (the predictor), two sparse products
 and a few vector operations, all in one numba loop (:mod:`wheelrail.fe._kernel`;
-:func:`reference_moving_contact` is its plain-numpy twin); ``g_n`` is a combination of the 4 columns of ``K_eff⁻¹`` of the
-loaded element's nodal d.o.f., computed once per node as the wheel reaches it.
+:func:`reference_moving_contact` is its plain-numpy twin); ``g_n`` is a
+combination of the 4 columns of ``K_eff⁻¹`` of the loaded element's nodal
+d.o.f., computed once per node as the wheel reaches it.
 """
 
 from __future__ import annotations

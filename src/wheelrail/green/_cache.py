@@ -34,7 +34,7 @@ def default_cache_dir() -> Path:
 
 
 def cache_key(params: Parameters, speed: float, step: float, memory: float, df: float,
-              fmax: float, model: TrackModel | str) -> str:
+              fmax: float, model: TrackModel | str, static_correction: bool = True) -> str:
     """Hash of everything a Green matrix depends on (the wheel and contact excluded)."""
     from wheelrail import __version__
 
@@ -42,7 +42,8 @@ def cache_key(params: Parameters, speed: float, step: float, memory: float, df: 
     payload = json.dumps(
         {"track": track, "model": str(TrackModel(model)), "speed": repr(float(speed)),
          "step": repr(float(step)), "memory": repr(float(memory)), "df": repr(float(df)),
-         "fmax": repr(float(fmax)), "version": __version__},
+         "fmax": repr(float(fmax)), "static_correction": bool(static_correction),
+         "version": __version__},
         sort_keys=True)
     return hashlib.sha256(payload.encode()).hexdigest()[:32]
 
@@ -60,12 +61,12 @@ class GreenCache:
 
     def get_or_build(self, params: Parameters, speed: float, step: float, *,
                      memory: float = DEFAULT_MEMORY, df: float = DEFAULT_DF,
-                     fmax: float = DEFAULT_FMAX, model: TrackModel | str = TrackModel.FULL
-                     ) -> tuple[GreenMatrix, bool]:
+                     fmax: float = DEFAULT_FMAX, model: TrackModel | str = TrackModel.FULL,
+                     static_correction: bool = True) -> tuple[GreenMatrix, bool]:
         """Return (Green matrix, True if it came from the cache)."""
         from wheelrail.io import atomic_path
 
-        key = cache_key(params, speed, step, memory, df, fmax, model)
+        key = cache_key(params, speed, step, memory, df, fmax, model, static_correction)
         file = self.path / f"{key}.npz"
         if file.is_file():
             try:
@@ -73,14 +74,16 @@ class GreenCache:
                     meta = z["meta"]
                     gm = GreenMatrix(S=z["S"], speed=float(meta[0]), step=float(meta[1]),
                                      dt=float(meta[2]), memory=float(meta[3]),
-                                     tail_fraction=float(meta[4]))
+                                     tail_fraction=float(meta[4]),
+                                     static_correction=bool(meta[5]))
                 return gm, True
-            except (OSError, KeyError, ValueError):
+            except (OSError, KeyError, ValueError, IndexError):
                 warnings.warn(f"ignoring unreadable Green-matrix cache file {file}",
                               stacklevel=2)
         gm = track_green_matrix(params, speed, step, memory=memory, df=df, fmax=fmax,
-                                model=model)
-        meta = np.array([gm.speed, gm.step, gm.dt, gm.memory, gm.tail_fraction])
+                                model=model, static_correction=static_correction)
+        meta = np.array([gm.speed, gm.step, gm.dt, gm.memory, gm.tail_fraction,
+                         float(gm.static_correction)])
         with atomic_path(file) as tmp:
             with open(tmp, "wb") as fh:
                 np.savez(fh, S=gm.S, meta=meta)

@@ -112,6 +112,8 @@ class GreenMatrix:
         T_m = K Δt [s].
     tail_fraction : float
         max |g| over the last 10 % of the memory / max |g| (decay check).
+    static_correction : bool
+        Whether ``S[:, 0]`` includes the residual (above-fmax) static compliance.
     """
 
     S: NDArray
@@ -120,6 +122,7 @@ class GreenMatrix:
     dt: float
     memory: float
     tail_fraction: float
+    static_correction: bool = True
 
     @property
     def n_per_bay(self) -> int:
@@ -179,10 +182,23 @@ def _bay_fields(waves: FloquetWaves, Nd: int, dx: float, model: TrackModel
     return a, W
 
 
+STATIC_FREQUENCY_HZ = 1e-3
+"""Frequency [Hz] standing for 0 in the static receptance (the Floquet solve needs ω > 0)."""
+
+
+def _static_point_receptance(params: Parameters, Nd: int, dx: float,
+                             model: TrackModel) -> NDArray:
+    """Static point receptance α(x_q, x_q, 0) [m/N] at the N_d samples of one bay."""
+    waves = floquet_waves(params, [2.0 * np.pi * STATIC_FREQUENCY_HZ], model)
+    a, W = _bay_fields(waves, Nd, dx, model)
+    return np.sum(a * W, axis=-1)[0].real
+
+
 def track_green_matrix(params: Parameters, speed: float, step: float, *,
                        memory: float = DEFAULT_MEMORY, df: float = DEFAULT_DF,
                        fmax: float = DEFAULT_FMAX,
-                       model: TrackModel | str = TrackModel.FULL) -> GreenMatrix:
+                       model: TrackModel | str = TrackModel.FULL,
+                       static_correction: bool = True) -> GreenMatrix:
     """Build the track Green matrix for speed ``V`` and sample step ``Δx`` (physics.md §6).
 
     Uses the infinite-track Floquet solution: for every frequency one eigen
@@ -191,6 +207,16 @@ def track_green_matrix(params: Parameters, speed: float, step: float, *,
     transform for all (source, lag) pairs as one real matrix product, using
     ``sin ω(m−p)Δt = sin ωmΔt cos ωpΔt − cos ωmΔt sin ωpΔt`` to separate the
     source index ``p`` from the receiver index ``m = p + k``.
+
+    With ``static_correction`` (default) the compliance that the truncated
+    transform misses — the receptance above ``fmax``, ≈ 1.1 % above a sleeper
+    and 1.3 % at mid-span for the seed track, and more of the difference
+    between the two that drives the parametric excitation — is added as an
+    instantaneous (quasi-static) term, the residual-compliance correction of
+    modal superposition: ``S[q, 0] += α(x_q, x_q, 0) − ∫_0^{T_m} g(x_q, x_q, t) dt``,
+    with the integral of the sine sum in closed form. A slow load then feels
+    the exact static track. ``static_correction=False`` is the seed paper's
+    plain recipe.
 
     Warns (:class:`GreenTruncationWarning`) when the Green functions have not
     decayed within the memory.
@@ -253,5 +279,10 @@ def track_green_matrix(params: Parameters, speed: float, step: float, *,
     k = np.arange(K + 1)
     S = G[(q[:, None] - k[None, :]) % Nd, k[None, :]] * dt
     S[:, 0] = dt**2 * slope0 / 12.0
+    if static_correction:
+        T = K * dt
+        truncated = (2.0 / np.pi) * ((wt * (1.0 - np.cos(omega * T)) / omega) @ -point.imag)
+        S[:, 0] += _static_point_receptance(params, Nd, dx, model) - truncated
     return GreenMatrix(S=np.ascontiguousarray(S), speed=V, step=dx, dt=dt,
-                       memory=K * dt, tail_fraction=tail_fraction)
+                       memory=K * dt, tail_fraction=tail_fraction,
+                       static_correction=bool(static_correction))

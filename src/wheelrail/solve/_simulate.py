@@ -127,7 +127,8 @@ def simulate(params: Parameters, speed: float, *, roughness: RoughnessProfile | 
              start: Start = "static", bays: int = 40, solver: Solver = "green",
              cache: GreenCache | None = None, memory: float = DEFAULT_MEMORY,
              df: float = DEFAULT_DF, fmax: float = DEFAULT_FMAX,
-             model: TrackModel | str = TrackModel.FULL) -> Simulation:
+             model: TrackModel | str = TrackModel.FULL,
+             static_correction: bool = True) -> Simulation:
     """Simulate a wheel rolling at constant speed on the discretely supported rail.
 
     Parameters
@@ -157,6 +158,10 @@ def simulate(params: Parameters, speed: float, *, roughness: RoughnessProfile | 
         Green-matrix memory [s], frequency step [Hz] and upper frequency [Hz].
     model : TrackModel or str
         Track model (default ``full``).
+    static_correction : bool
+        Add the compliance above ``fmax`` as a quasi-static term to the Green
+        matrix (default; see :func:`wheelrail.green.track_green_matrix`);
+        False is the seed paper's plain truncated recipe.
 
     Returns
     -------
@@ -183,10 +188,11 @@ def simulate(params: Parameters, speed: float, *, roughness: RoughnessProfile | 
     cache_hit: bool | None = None
     if solver == "green":
         if cache is None:
-            gm = track_green_matrix(params, V, dx, memory=memory, df=df, fmax=fmax, model=model)
+            gm = track_green_matrix(params, V, dx, memory=memory, df=df, fmax=fmax, model=model,
+                                    static_correction=static_correction)
         else:
             gm, cache_hit = cache.get_or_build(params, V, dx, memory=memory, df=df, fmax=fmax,
-                                               model=model)
+                                               model=model, static_correction=static_correction)
         K = gm.n_memory
         if start == "static":
             q_hist = np.full(K, wheel.Q0)
@@ -223,6 +229,7 @@ def simulate(params: Parameters, speed: float, *, roughness: RoughnessProfile | 
         "step_m": dx,
         "time_step_s": dt,
         "memory_s": used_memory,
+        "static_correction": bool(static_correction) if solver == "green" else None,
         "frequency_step_hz": df,
         "frequency_max_hz": fmax,
         "bays_run": int(bays),
