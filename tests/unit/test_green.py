@@ -16,6 +16,8 @@ from wheelrail.green import (
 )
 from wheelrail.track import receptance
 
+pytestmark = pytest.mark.filterwarnings("ignore::wheelrail.green.GreenTruncationWarning")
+
 MATRIX_VS_DIRECT_RTOL = 1e-10
 """The Green matrix (BLAS product over separated phases) and the direct inverse transform
 of the receptance are the same sum in a different order: agreement to round-off."""

@@ -9,6 +9,8 @@ from wheelrail.contact import SineRoughness, contact_tables, hertz_force, solve_
 from wheelrail.green import track_green_matrix
 from wheelrail.solve import run_kernel, run_kernel_numpy
 
+pytestmark = pytest.mark.filterwarnings("ignore::wheelrail.green.GreenTruncationWarning")
+
 TWIN_RTOL = 1e-12
 """Same algorithm, only the summation order of the history dot product differs."""
 

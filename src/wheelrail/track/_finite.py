@@ -55,8 +55,9 @@ An exact element is singular at the clamped-clamped resonances of the span
 (first one at ``L ≈ 0.75 λ``); keeping ``L ≤ 0.4 λ`` keeps ``T12`` well
 conditioned at every frequency of the grid."""
 
-_NODE_MERGE = 1e-9
-"""Positions closer than this fraction of the bay are one node."""
+_NODE_MERGE = 1e-6
+"""Positions closer than this fraction of the bay are one node (a shorter exact element
+would be ill-conditioned; the receptance changes by ~1e-6 relative over 1e-6 d)."""
 
 _CHUNK = 128
 """Frequencies assembled at once (bounds the memory of the band storage)."""
