@@ -191,9 +191,12 @@ def hertz_constant(contact: Contact, wheel_radius: float,
     if contact.C_H is not None:
         check_range("wheel_radius", wheel_radius, "m", gt=0.0)
         return np.full(kappa.shape, float(contact.C_H))
-    a_min, _, K, D, _ = _ellipse_terms(contact, wheel_radius, kappa)
+    # Solve once per distinct curvature (a smooth rail has one).
+    values, inverse = np.unique(kappa, return_inverse=True)
+    a_min, _, K, D, _ = _ellipse_terms(contact, wheel_radius, values)
     e_star = contact_modulus(contact)
-    return np.asarray(2.0 * math.pi * e_star / (3.0 * K**1.5) * np.sqrt(D / a_min))
+    c_h = 2.0 * math.pi * e_star / (3.0 * K**1.5) * np.sqrt(D / a_min)
+    return np.asarray(c_h[inverse].reshape(kappa.shape))
 
 
 def contact_ellipse(contact: Contact, wheel_radius: float, load: ArrayLike,

@@ -146,7 +146,7 @@ def samples_per_bay(d: float, step: float) -> int:
     return n
 
 
-_ROW_BLOCK = 256
+_ROW_BLOCK = 128
 """Source positions per block of the Green-matrix product (limits wasted receiver columns)."""
 
 
@@ -167,17 +167,25 @@ def _bay_fields(waves: FloquetWaves, Nd: int, dx: float, model: TrackModel
     _, iw = state_layout(model)
     nf = waves.omega.size
     fwd = scipy.linalg.expm(waves.A * dx)
-    back = scipy.linalg.expm(-waves.A * dx)
+    back = np.linalg.inv(fwd)
     B0 = np.concatenate([waves.phi[..., :half], -waves.phi[..., half:]], axis=-1)
     C = np.linalg.inv(B0)[:, :half, :]  # rows giving the right-wave amplitudes
-    u = np.zeros((nf, Nd, n), dtype=complex)  # exp(-A jΔx) r
-    u[:, 0, half + (1 if n == 6 else 0)] = -1.0  # unit jump of the shear force
-    r = np.zeros((nf, Nd, n), dtype=complex)  # e_wᵀ exp(A jΔx)
+    # Columns j = 0..B-1 by single steps, then whole blocks of B by exp(∓A BΔx).
+    B = max(1, int(np.sqrt(Nd)))
+    u = np.zeros((nf, n, Nd), dtype=complex)  # exp(-A jΔx) r, column j
+    u[:, half + (1 if n == 6 else 0), 0] = -1.0  # unit jump of the shear force
+    r = np.zeros((nf, Nd, n), dtype=complex)  # e_wᵀ exp(A jΔx), row j
     r[:, 0, iw] = 1.0
-    for j in range(1, Nd):
-        u[:, j] = np.einsum("fab,fb->fa", back, u[:, j - 1])
-        r[:, j] = np.einsum("fa,fab->fb", r[:, j - 1], fwd)
-    a = np.einsum("fin,fjn->fji", C, u)
+    for j in range(1, min(B, Nd)):
+        u[:, :, j] = (back @ u[:, :, j - 1, None])[..., 0]
+        r[:, j] = (r[:, j - 1, None, :] @ fwd)[:, 0]
+    back_b = np.linalg.matrix_power(back, B)
+    fwd_b = np.linalg.matrix_power(fwd, B)
+    for j0 in range(B, Nd, B):
+        j1 = min(Nd, j0 + B)
+        u[:, :, j0:j1] = back_b @ u[:, :, j0 - B:j1 - B]
+        r[:, j0:j1] = r[:, j0 - B:j1 - B] @ fwd_b
+    a = np.einsum("fin,fnj->fji", C, u)
     W = r @ waves.phi[..., :half]
     return a, W
 
@@ -191,7 +199,7 @@ def _static_point_receptance(params: Parameters, Nd: int, dx: float,
     """Static point receptance α(x_q, x_q, 0) [m/N] at the N_d samples of one bay."""
     waves = floquet_waves(params, [2.0 * np.pi * STATIC_FREQUENCY_HZ], model)
     a, W = _bay_fields(waves, Nd, dx, model)
-    return np.sum(a * W, axis=-1)[0].real
+    return np.einsum("fpi,fpi->fp", a, W)[0].real
 
 
 def track_green_matrix(params: Parameters, speed: float, step: float, *,
@@ -234,36 +242,47 @@ def track_green_matrix(params: Parameters, speed: float, step: float, *,
     waves = floquet_waves(params, omega, model)
     a, W = _bay_fields(waves, Nd, dx, model)
     # G_q'(0) = ∂g(x_q, x_q, t)/∂t at t = 0 (∂g/∂x' vanishes there since g(·, ·, 0) = 0).
-    point = np.sum(a * W, axis=-1)  # α(x_q, x_q, ω), (nf, Nd)
+    point = np.einsum("fpi,fpi->fp", a, W)  # α(x_q, x_q, ω), (nf, Nd)
     slope0 = -(2.0 / np.pi) * ((wt * omega) @ point.imag)
     # Right-going wave displacement at receiver samples m = p + k (m // Nd bays further on):
     # psi[f, m, i] = λ_i^(m // Nd) W[f, m mod Nd, i].
     half = waves.n // 2
     M = Nd + K
     n_bays = -(-M // Nd)
-    lam_pow = waves.lam[:, None, :half] ** np.arange(n_bays)[None, :, None]  # (nf, bays, half)
-    psi = (lam_pow[:, :, None, :] * W[:, None, :, :]).reshape(omega.size, -1, half)[:, :M]
+    lam_pow = waves.lam[:, :half, None] ** np.arange(n_bays)[None, None, :]  # (nf, half, bays)
+    Wt = np.swapaxes(W, 1, 2)  # (nf, half, Nd)
+    psi = (lam_pow[:, :, :, None] * Wt[:, :, None, :]).reshape(omega.size, half, -1)[..., :M]
     tp = np.arange(Nd) * dt
     tm = np.arange(M) * dt
     # sin ω(m−p)Δt = sin ωmΔt cos ωpΔt − cos ωmΔt sin ωpΔt, so that
-    # Σ_f,i Im(a ψ) sin ω(m−p)Δt = Im(L @ R) with L = [a cos, −a sin], R = [ψ sin; ψ cos].
-    L = np.concatenate([a * np.cos(np.outer(omega, tp))[:, :, None],
-                        -a * np.sin(np.outer(omega, tp))[:, :, None]], axis=0)
-    L = L.transpose(1, 0, 2).reshape(Nd, -1)  # (Nd, 2 nf half)
-    R = np.concatenate([psi * (wt[:, None] * np.sin(np.outer(omega, tm)))[:, :, None],
-                        psi * (wt[:, None] * np.cos(np.outer(omega, tm)))[:, :, None]], axis=0)
-    R = R.transpose(0, 2, 1).reshape(-1, M)  # (2 nf half, M)
-    # Im(L @ R) = Re L @ Im R + Im L @ Re R, as one real product per block of sources.
-    Lr = np.concatenate([L.real, L.imag], axis=1)
-    Rr = np.concatenate([R.imag, R.real], axis=0)
-    del L, R, psi
+    # Σ_f,i Im(a ψ) sin ω(m−p)Δt = Im(L @ R) with L = [a cos, −a sin], R = [ψ sin; ψ cos];
+    # Im(L @ R) = Re L @ Im R + Im L @ Re R is one real product [Re L, Im L] @ [Im R; Re R].
+    cp, sp = np.cos(np.outer(omega, tp)), np.sin(np.outer(omega, tp))  # (nf, Nd)
+    L = np.empty((Nd, 4, omega.size, half))
+    at = np.swapaxes(a, 0, 1)  # (Nd, nf, half)
+    L[:, 0] = at.real * cp.T[:, :, None]
+    L[:, 1] = -at.real * sp.T[:, :, None]
+    L[:, 2] = at.imag * cp.T[:, :, None]
+    L[:, 3] = -at.imag * sp.T[:, :, None]
+    Lr = L.reshape(Nd, -1)
+    sm = wt[:, None] * np.sin(np.outer(omega, tm))  # (nf, M)
+    cm = wt[:, None] * np.cos(np.outer(omega, tm))
+    R = np.empty((4, omega.size, half, M))
+    psi_im, psi_re = np.ascontiguousarray(psi.imag), np.ascontiguousarray(psi.real)
+    np.multiply(psi_im, sm[:, None, :], out=R[0])
+    np.multiply(psi_im, cm[:, None, :], out=R[1])
+    np.multiply(psi_re, sm[:, None, :], out=R[2])
+    np.multiply(psi_re, cm[:, None, :], out=R[3])
+    Rr = R.reshape(-1, M)
+    del psi
     G = np.empty((Nd, K + 1))
-    lags = np.arange(K + 1)
     for p0 in range(0, Nd, _ROW_BLOCK):
         p1 = min(Nd, p0 + _ROW_BLOCK)
         block = Lr[p0:p1] @ Rr[:, p0:p1 + K]
-        rows = np.arange(p1 - p0)
-        G[p0:p1] = block[rows[:, None], rows[:, None] + lags[None, :]]
+        # G[p, k] = block[p - p0, p - p0 + k]: a strided view of the band of the block.
+        s0, s1 = block.strides
+        G[p0:p1] = np.lib.stride_tricks.as_strided(block, shape=(p1 - p0, K + 1),
+                                                   strides=(s0 + s1, s1), writeable=False)
     G *= -2.0 / np.pi
     G[:, 0] = 0.0
     peak = np.max(np.abs(G))

@@ -15,13 +15,19 @@ from wheelrail.contact import solve_contact_force
 _contact = numba.njit(cache=True)(solve_contact_force)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath={"reassoc", "contract"})
 def green_kernel(S: NDArray, q0: int, q_hist: NDArray, z0: float, v0: float, a0: float,
                  delta_r: NDArray, c_h: NDArray, M_w: float, Q0: float, dt: float
                  ) -> tuple[NDArray, NDArray, NDArray]:
-    """The Green's-function time-stepping loop (see :mod:`wheelrail.solve._kernel`)."""
+    """The Green's-function time-stepping loop (see :mod:`wheelrail.solve._kernel`).
+
+    The history sum runs over ``S`` reversed along the lag so that both operands are
+    read forwards (vectorisable; the reassociated sum differs from the reference only
+    by round-off).
+    """
     Nd, K1 = S.shape
     K = K1 - 1
+    Sr = np.ascontiguousarray(S[:, :0:-1])  # Sr[q, j] = S[q, K - j], j = 0..K-1
     n_steps = delta_r.shape[0]
     Q = np.empty(K + n_steps)
     Q[:K] = q_hist
@@ -32,8 +38,8 @@ def green_kernel(S: NDArray, q0: int, q_hist: NDArray, z0: float, v0: float, a0:
     for n in range(n_steps):
         q = (q0 + n) % Nd
         w_hist = 0.0
-        for k in range(1, K + 1):
-            w_hist += S[q, k] * Q[K + n - k]
+        for j in range(K):
+            w_hist += Sr[q, j] * Q[n + j]
         z_pred = z + dt * v + 0.25 * dt * dt * a
         qn = _contact(z_pred + b * Q0 - w_hist - delta_r[n], b + S[q, 0], c_h[n])
         a_new = (Q0 - qn) / M_w
