@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from wheelrail.errors import ParameterError
@@ -21,6 +21,15 @@ evaluated in O(1) dimensionless variables (entries of order 1e3 at most)."""
 
 RECIPROCITY_RTOL = 1e-9
 """α(x1, x2) = α(x2, x1) of a symmetric global matrix: round-off of the banded LU."""
+NODE_CLEARANCE = 1e-3
+"""Fraction of the bay kept between a sampled point and the support/mid-span nodes: a much
+shorter exact element is ill-conditioned (1e-5 d from a node costs ~1e-6 relative accuracy,
+documented in finite_receptance), which is a limit of the formulation, not of reciprocity."""
+
+
+def _clear_of_nodes(x: float, d: float = 0.6) -> bool:
+    r = (x / (0.5 * d)) % 1.0
+    return min(r, 1.0 - r) * 0.5 > NODE_CLEARANCE
 
 SIGN_SLACK = 1e-12
 """Im α ≤ SIGN_SLACK·|α|: round-off allowance on the dissipation sign."""
@@ -108,7 +117,8 @@ def test_bar_element_wave(params: Parameters) -> None:
 @given(x1=st.floats(-2.9, 2.9), x2=st.floats(-2.9, 2.9),
        model=st.sampled_from(["full", "timo_vrot", "timo_v", "euler_v"]))
 def test_reciprocity(params: Parameters, x1: float, x2: float, model: str) -> None:
-    """α(x1, x2) = α(x2, x1) for any two points of a 10-bay track."""
+    """α(x1, x2) = α(x2, x1) for any two points of a 10-bay track (clear of the nodes)."""
+    assume(_clear_of_nodes(x1) and _clear_of_nodes(x2) and abs(x1 - x2) > NODE_CLEARANCE * 0.6)
     f = [30.0, 450.0, 1075.0, 2500.0]
     a12 = finite_receptance(params, f, x1, [x2], model, n_bays=10)[:, 0]
     a21 = finite_receptance(params, f, x2, [x1], model, n_bays=10)[:, 0]

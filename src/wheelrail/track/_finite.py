@@ -196,6 +196,11 @@ def finite_receptance(params: Parameters, frequencies_hz: ArrayLike, x_force: fl
                       ends: Literal["free", "pinned"] = "free") -> NDArray[np.complex128]:
     """Vertical receptance of a finite track of ``n_bays`` bays (physics.md §3.4).
 
+    Accuracy note: a force or response point closer than about 1e-3 d to a
+    support or mid-span node makes a very short exact element, which is
+    ill-conditioned (at 1e-5 d the result loses ~1e-6 relative accuracy);
+    points within 1e-6 d are merged with the node.
+
     The rail runs from the first to the last of the ``n_bays + 1`` sleepers,
     which stand at ``x = i d`` for ``i = −⌊n_bays/2⌋ … n_bays − ⌊n_bays/2⌋``:
     the central sleeper is at ``x = 0``, so positions are those of the
