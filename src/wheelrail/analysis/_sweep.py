@@ -76,7 +76,7 @@ MAX_RESTARTS = 3
 """Default number of fresh executors tried after workers died."""
 
 SIMULATE_OPTIONS = ("wheel_radius", "variable_hertz", "step", "start", "bays", "solver",
-                    "memory", "df", "fmax", "model")
+                    "memory", "df", "fmax", "model", "static_correction")
 """Keyword arguments of :func:`wheelrail.solve.simulate` a sweep may fix for all cases.
 
 ``roughness`` comes from each case and ``cache`` from :func:`run_sweep`'s

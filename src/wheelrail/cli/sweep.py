@@ -129,6 +129,9 @@ def sweep(
         "--bays", help="Sleeper bays travelled per simulation (default 40).")] = None,
     step: Annotated[float | None, typer.Option(
         "--step", help="Sample step in mm (default 0.5 below 16 m/s, 1 above).")] = None,
+    no_static_correction: Annotated[bool, typer.Option(
+        "--no-static-correction", help="The seed paper's plain truncated Green functions "
+        "(no quasi-static compliance above fmax).")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", help="No progress output.")] = False,
 ) -> None:
     """Simulate every speed (× amplitude), resumable; write sweep.csv, sweep.nc and plots.
@@ -159,6 +162,8 @@ def sweep(
         options["bays"] = bays
     if step is not None:
         options["step"] = step * 1e-3
+    if no_static_correction:
+        options["static_correction"] = False
     try:
         with ExitStack() as stack:
             executor = (stack.enter_context(scheduler_executor(scheduler))
