@@ -8,11 +8,14 @@ so that ``wheelrail --help`` stays fast.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from wheelrail.model import Parameters
+
+if TYPE_CHECKING:
+    from wheelrail.green import GreenCache
 
 app = typer.Typer(
     name="wheelrail",
@@ -41,3 +44,23 @@ def load_track(track: Path | None) -> Parameters:
     from wheelrail.io import load_parameters
 
     return load_parameters(track)
+
+CacheDirOption = Annotated[
+    Path | None, typer.Option("--cache-dir", help="Green-matrix cache folder (default: the "
+                              "platform's user cache folder).")]
+NoCacheOption = Annotated[bool, typer.Option("--no-cache", help="Neither read nor write the "
+                                             "Green-matrix cache.")]
+NoStaticCorrectionOption = Annotated[bool, typer.Option(
+    "--no-static-correction", help="The seed paper's plain truncated Green functions "
+    "(no quasi-static compliance above fmax).")]
+QuietOption = Annotated[bool, typer.Option("--quiet", help="No progress output.")]
+
+
+def make_cache(cache_dir: Path | None, no_cache: bool) -> GreenCache | None:
+    """The Green-matrix cache the options describe (None with --no-cache)."""
+    from wheelrail.errors import ParameterError
+    from wheelrail.green import GreenCache
+
+    if no_cache and cache_dir is not None:
+        raise ParameterError("--cache-dir and --no-cache exclude each other")
+    return None if no_cache else GreenCache(cache_dir)

@@ -13,7 +13,15 @@ from typing import Annotated
 
 import typer
 
-from wheelrail.cli._app import TrackOption, app, load_track
+from wheelrail.cli._app import (
+    CacheDirOption,
+    NoCacheOption,
+    QuietOption,
+    TrackOption,
+    app,
+    load_track,
+    make_cache,
+)
 from wheelrail.errors import ParameterError
 
 
@@ -33,12 +41,9 @@ def reproduce(
     ] = None,
     scheduler: Annotated[str | None, typer.Option(
         "--scheduler", help="Run the sweeps on the Dask cluster at this address.")] = None,
-    cache_dir: Annotated[Path | None, typer.Option(
-        "--cache-dir", help="Green-matrix cache folder (default: the platform's cache dir).")
-    ] = None,
-    no_cache: Annotated[bool, typer.Option(
-        "--no-cache", help="Do not read or write the Green-matrix cache.")] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", help="No progress output.")] = False,
+    cache_dir: CacheDirOption = None,
+    no_cache: NoCacheOption = False,
+    quiet: QuietOption = False,
 ) -> None:
     """Regenerate the paper's figures (PNG + data) and report.md / report.html.
 
@@ -48,13 +53,11 @@ def reproduce(
     from wheelrail.analysis import reproduce as run
     from wheelrail.analysis._sweep import process_pool
     from wheelrail.cli.sweep import scheduler_executor
-    from wheelrail.green import GreenCache
 
     if workers is not None and scheduler is not None:
         raise ParameterError("--workers is for the local pool; with --scheduler the cluster's "
                              "workers are used")
-    if no_cache and cache_dir is not None:
-        raise ParameterError("--cache-dir and --no-cache exclude each other")
+    cache = make_cache(cache_dir, no_cache)
     params = load_track(track)
     keys = None if figures is None else [k.strip() for k in figures.split(",") if k.strip()]
     try:
@@ -64,7 +67,7 @@ def reproduce(
             else:  # one pool for all the sweeps of the run
                 executor = stack.enter_context(process_pool(workers))
             report = run(params, out, quick=quick, executor=executor,
-                         cache=None if no_cache else GreenCache(cache_dir), figures=keys,
+                         cache=cache, figures=keys,
                          progress=not quiet)
     except SweepInterrupted as exc:
         print(f"wheelrail: {exc}", file=sys.stderr)

@@ -8,11 +8,19 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from wheelrail.cli._app import OutOption, TrackOption, app, load_track
+from wheelrail.cli._app import (
+    CacheDirOption,
+    NoCacheOption,
+    NoStaticCorrectionOption,
+    OutOption,
+    TrackOption,
+    app,
+    load_track,
+    make_cache,
+)
 
 if TYPE_CHECKING:
     from wheelrail.contact import RoughnessProfile
-    from wheelrail.green import GreenCache
 
 
 class RoughnessKind(StrEnum):
@@ -46,13 +54,6 @@ class ModelKind(StrEnum):
     euler_v = "euler_v"
 
 
-CacheDirOption = Annotated[
-    Path | None, typer.Option("--cache-dir", help="Green-matrix cache folder "
-                              "(default: the platform's user cache folder).")]
-NoCacheOption = Annotated[bool, typer.Option("--no-cache", help="Neither read nor write the "
-                                             "Green-matrix cache.")]
-
-
 def make_roughness(kind: RoughnessKind, wavelength: float | None, amplitude: float | None,
                    roughness_file: Path | None) -> RoughnessProfile | None:
     """The roughness profile the options describe (None for a smooth rail)."""
@@ -71,13 +72,6 @@ def make_roughness(kind: RoughnessKind, wavelength: float | None, amplitude: flo
         raise ParameterError("--wavelength/--amplitude/--roughness-file need --roughness sine "
                              "or file")
     return None
-
-
-def make_cache(cache_dir: Path | None, no_cache: bool) -> GreenCache | None:
-    """The Green-matrix cache the options describe (None with --no-cache)."""
-    from wheelrail.green import GreenCache
-
-    return None if no_cache else GreenCache(cache_dir)
 
 
 @app.command()
@@ -102,9 +96,7 @@ def simulate(
     solver: Annotated[SolverKind, typer.Option(help="Track response.")] = SolverKind.green,
     model: Annotated[ModelKind, typer.Option(help="Track model.")] = ModelKind.full,
     memory: Annotated[float, typer.Option(help="Green-matrix memory [ms].")] = 50.0,
-    no_static_correction: Annotated[bool, typer.Option(
-        "--no-static-correction", help="The seed paper's plain truncated Green functions "
-        "(no quasi-static compliance above fmax).")] = False,
+    no_static_correction: NoStaticCorrectionOption = False,
     cache_dir: CacheDirOption = None,
     no_cache: NoCacheOption = False,
 ) -> None:

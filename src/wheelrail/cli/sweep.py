@@ -16,7 +16,17 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from wheelrail.cli._app import OutOption, TrackOption, app, load_track
+from wheelrail.cli._app import (
+    CacheDirOption,
+    NoCacheOption,
+    NoStaticCorrectionOption,
+    OutOption,
+    QuietOption,
+    TrackOption,
+    app,
+    load_track,
+    make_cache,
+)
 from wheelrail.errors import ConfigError, ParameterError
 
 if TYPE_CHECKING:
@@ -114,11 +124,8 @@ def sweep(
     scheduler: Annotated[str | None, typer.Option(
         "--scheduler", help="Run on the Dask cluster at this address (tcp://HOST:PORT) instead "
         "of a local process pool.")] = None,
-    cache_dir: Annotated[Path | None, typer.Option(
-        "--cache-dir", help="Green-matrix cache folder (default: the platform's cache dir).")
-    ] = None,
-    no_cache: Annotated[bool, typer.Option(
-        "--no-cache", help="Do not read or write the Green-matrix cache.")] = False,
+    cache_dir: CacheDirOption = None,
+    no_cache: NoCacheOption = False,
     wheel_radius: Annotated[bool, typer.Option(
         "--wheel-radius/--no-wheel-radius",
         help="Equivalent roughness with the wheel-radius filter (default) or plain roughness.")
@@ -129,10 +136,8 @@ def sweep(
         "--bays", help="Sleeper bays travelled per simulation (default 40).")] = None,
     step: Annotated[float | None, typer.Option(
         "--step", help="Sample step in mm (default 0.5 below 16 m/s, 1 above).")] = None,
-    no_static_correction: Annotated[bool, typer.Option(
-        "--no-static-correction", help="The seed paper's plain truncated Green functions "
-        "(no quasi-static compliance above fmax).")] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", help="No progress output.")] = False,
+    no_static_correction: NoStaticCorrectionOption = False,
+    quiet: QuietOption = False,
 ) -> None:
     """Simulate every speed (× amplitude), resumable; write sweep.csv, sweep.nc and plots.
 
@@ -146,16 +151,12 @@ def sweep(
     if workers is not None and scheduler is not None:
         raise ParameterError("--workers is for the local pool; with --scheduler the cluster's "
                              "workers are used")
-    if no_cache and cache_dir is not None:
-        raise ParameterError("--cache-dir and --no-cache exclude each other")
     params = load_track(track)
     cases = sweep_cases(
         parse_values(speeds, name="--speeds", unit="m/s"),
         None if amplitudes is None else parse_values(amplitudes, name="--amplitudes", unit="m"),
         wavelength)
-    from wheelrail.green import GreenCache
-
-    cache = None if no_cache else GreenCache(cache_dir)
+    cache = make_cache(cache_dir, no_cache)
     options: dict[str, object] = {"wheel_radius": wheel_radius,
                                   "variable_hertz": not constant_hertz}
     if bays is not None:
