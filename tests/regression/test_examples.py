@@ -26,11 +26,12 @@ def test_corrugation_example():
     assert out["effective_force_n"] > 0.0
 
 
+def test_speed_sweep_example(tmp_path):
+    out = runpy.run_path(str(EXAMPLES / "speed_sweep.py"))["main"](tmp_path / "sweep")
+    assert 28.0 <= out["resonance_speed_m_s"] <= 30.0  # physics.md §10 T1
+    assert (tmp_path / "sweep" / "sweep.csv").is_file()
+
+
 def test_every_example_is_tested():
-    tested = {"receptance.py", "simulate_corrugation.py"}
-    assert {p.name for p in EXAMPLES.glob("*.py")} <= tested | _others()
-
-
-def _others() -> set[str]:
-    """Examples tested in other modules (sweep examples live with the sweep tests)."""
-    return {"speed_sweep.py"}
+    tested = {"receptance.py", "simulate_corrugation.py", "speed_sweep.py"}
+    assert {p.name for p in EXAMPLES.glob("*.py")} == tested
