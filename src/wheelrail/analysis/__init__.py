@@ -1,5 +1,6 @@
 """Analyses of simulation results: steady state, spectra, sweeps, resonance finding."""
 
+from wheelrail.analysis import _figures  # noqa: F401  (registers the paper's figure builders)
 from wheelrail.analysis._report import (
     FIGURES,
     Comparison,
