@@ -318,7 +318,7 @@ class BuildContext:
 
     def save(self, ax: Axes, name: str) -> Path:
         """Save a plot as ``<out_dir>/<name>.png``."""
-        from wheelrail.plot._sweep import save_figure
+        from wheelrail.plot import save_figure
 
         return save_figure(ax, self.out_dir / f"{name}.png")
 

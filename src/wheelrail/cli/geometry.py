@@ -82,18 +82,8 @@ def geometry(
 
 def _plots(ds: xr.Dataset, out: Path) -> None:
     """Write the two PNG figures (Fig. 2.2b and 2.2c)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from wheelrail.io import atomic_path
-    from wheelrail.plot import plot_equivalent_roughness, plot_hertz_along
+    from wheelrail.plot import plot_equivalent_roughness, plot_hertz_along, save_figure
 
     for name, fn in (("equivalent_roughness.png", plot_equivalent_roughness),
                      ("contact_stiffness.png", plot_hertz_along)):
-        fig, ax = plt.subplots(figsize=(7.0, 4.0), layout="constrained")
-        fn(ds, ax)
-        with atomic_path(out / name) as tmp:
-            fig.savefig(tmp, format="png", dpi=120)
-        plt.close(fig)
+        save_figure(fn(ds), out / name, dpi=120)

@@ -98,34 +98,20 @@ def receptance(
     typer.echo(_table(summary, out))
 
 
-def _save(fig: Any, path: Path) -> None:
-    from wheelrail.io import atomic_path
-
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=120)
-
-
 def _plots(ds: Any, comparison: Any, out: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     from wheelrail.plot import (
         plot_displacement_ratios,
         plot_force_ratio,
         plot_model_comparison,
         plot_receptances,
+        save_figure,
     )
 
     for name, fn, data in (("receptances.png", plot_receptances, ds),
                            ("displacements.png", plot_displacement_ratios, ds),
                            ("contact_force.png", plot_force_ratio, ds),
                            ("model_comparison.png", plot_model_comparison, comparison)):
-        fig, ax = plt.subplots(figsize=(7.0, 4.5), constrained_layout=True)
-        fn(data, ax=ax)
-        _save(fig, out / name)
-        plt.close(fig)
+        save_figure(fn(data), out / name, dpi=120)
 
 
 def _table(summary: dict[str, Any], out: Path) -> str:

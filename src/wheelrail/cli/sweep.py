@@ -66,8 +66,7 @@ def sweep_plots(ds: xr.Dataset, out: Path) -> list[Path]:
     """Write the Fig. 3.3- and Fig. 3.7-style plots that the sweep's shape allows."""
     import numpy as np
 
-    from wheelrail.plot import plot_effective_force_vs_speed, plot_force_vs_amplitude
-    from wheelrail.plot._sweep import save_figure
+    from wheelrail.plot import plot_effective_force_vs_speed, plot_force_vs_amplitude, save_figure
 
     written = []
     speeds = np.unique(ds["speed_m_s"].values)

@@ -1,5 +1,6 @@
 """Plots (matplotlib, imported lazily inside each function)."""
 
+from wheelrail.plot._common import new_axes, save_figure
 from wheelrail.plot._geometry import plot_equivalent_roughness, plot_hertz_along
 from wheelrail.plot._receptance import (
     plot_displacement_ratios,
@@ -20,6 +21,7 @@ from wheelrail.plot._timeseries import (
 )
 
 __all__ = [
+    "new_axes",
     "plot_contact_force",
     "plot_displacement_ratios",
     "plot_displacements",
@@ -33,4 +35,5 @@ __all__ = [
     "plot_simulation",
     "plot_spectrum",
     "plot_spectrum_ratio",
+    "save_figure",
 ]

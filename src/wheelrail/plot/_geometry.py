@@ -8,22 +8,11 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Literal
 
+from wheelrail.plot._common import new_axes
+
 if TYPE_CHECKING:
     import xarray as xr
     from matplotlib.axes import Axes
-
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is not None:
-        return ax
-    import matplotlib
-
-    if matplotlib.get_backend().lower() not in ("agg", "pdf", "svg", "ps", "cairo"):
-        matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    _, new_ax = plt.subplots(figsize=(7.0, 4.0), layout="constrained")
-    return new_ax
 
 
 def plot_equivalent_roughness(ds: xr.Dataset, ax: Axes | None = None) -> Axes:
@@ -40,7 +29,7 @@ def plot_equivalent_roughness(ds: xr.Dataset, ax: Axes | None = None) -> Axes:
     -------
     matplotlib Axes
     """
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.0))
     x_mm = ds["x"].values * 1e3
     ax.plot(x_mm, ds["roughness"].values * 1e6, label="roughness r")
     ax.plot(x_mm, ds["equivalent_roughness"].values * 1e6, "--",
@@ -76,7 +65,7 @@ def plot_hertz_along(ds: xr.Dataset, ax: Axes | None = None, *,
     """
     import numpy as np
 
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.0))
     x_mm = ds["x"].values * 1e3
     if quantity == "contact_stiffness":
         y, label = ds["contact_stiffness"].values / 1e9, "contact stiffness k_H [GN/m]"

@@ -11,19 +11,9 @@ from typing import Any
 
 import numpy as np
 
+from wheelrail.plot._common import new_axes
+
 _STYLE = {"sleeper": "-", "midspan": "--"}
-
-
-def _axes(ax: Any) -> Any:
-    if ax is not None:
-        return ax
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    _, new = plt.subplots(figsize=(7.0, 4.5), constrained_layout=True)
-    return new
 
 
 def _per_position(ax: Any, ds: Any, var: str, name: str, color: str | None = None) -> None:
@@ -45,7 +35,7 @@ def _finish(ax: Any, ylabel: str, title: str) -> Any:
 
 def plot_receptances(ds: Any, ax: Any = None) -> Any:
     """Fig. 3.1a: |receptance| of the rail (each position), the wheel and the contact [m/N]."""
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.5))
     f = ds["frequency"].values
     _per_position(ax, ds, "rail_receptance", "rail", "C0")
     ax.loglog(f, np.abs(ds["wheel_receptance"].values), color="C1", label="wheel")
@@ -56,7 +46,7 @@ def plot_receptances(ds: Any, ax: Any = None) -> Any:
 
 def plot_displacement_ratios(ds: Any, ax: Any = None) -> Any:
     """Fig. 3.1b: wheel |z_w/r| and rail |w/r| displacement per unit roughness [m/m]."""
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.5))
     _per_position(ax, ds, "wheel_per_roughness", "wheel", "C1")
     _per_position(ax, ds, "rail_per_roughness", "rail", "C0")
     return _finish(ax, "displacement / roughness [m/m]", "Wheel and rail displacement")
@@ -64,14 +54,14 @@ def plot_displacement_ratios(ds: Any, ax: Any = None) -> Any:
 
 def plot_force_ratio(ds: Any, ax: Any = None) -> Any:
     """Fig. 3.1c: contact force per unit roughness |Q/r| [N/m]."""
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.5))
     _per_position(ax, ds, "force_per_roughness", "contact force", "C3")
     return _finish(ax, "contact force / roughness [N/m]", "Contact force")
 
 
 def plot_model_comparison(ds: Any, ax: Any = None) -> Any:
     """|rail point receptance| of the track models around the pinned-pinned resonance [m/N]."""
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.5))
     f = ds["frequency"].values
     for k, model in enumerate(ds["model"].values):
         ax.semilogy(f, np.abs(ds["rail_receptance"].values[k]), label=str(model))

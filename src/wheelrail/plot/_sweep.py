@@ -9,26 +9,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from wheelrail.errors import ParameterError
+from wheelrail.plot._common import new_axes
 
 if TYPE_CHECKING:
     import xarray as xr
     from matplotlib.axes import Axes
-
-
-def _axes(ax: Axes | None) -> Axes:
-    """``ax``, or the axes of a new figure (no pyplot: any backend, no global state)."""
-    if ax is not None:
-        return ax
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(7.0, 4.2), layout="constrained")
-    return fig.add_subplot()
 
 
 def _groups(ds: xr.Dataset, by: tuple[str, ...]) -> list[tuple[tuple[float, ...], np.ndarray]]:
@@ -68,7 +58,7 @@ def plot_effective_force_vs_speed(ds: xr.Dataset, ax: Axes | None = None, *,
     """
     from wheelrail.analysis._sweep import find_local_maxima
 
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.2))
     groups = _groups(ds, ("wavelength_m", "amplitude_m"))
     for (wavelength, amplitude), idx in groups:
         v = ds["speed_m_s"].values[idx]
@@ -122,7 +112,7 @@ def plot_force_vs_amplitude(ds: xr.Dataset, ax: Axes | None = None, *,
     a = a[order]
     pick = {name: ds[name].values[sel][order] for name in
             ("max_force_n", "min_force_n", "effective_force_n", "contact_loss_fraction")}
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.2))
     ax.plot(a * 1e6, pick["max_force_n"] / 1e3, "o-", ms=3, label="maximum")
     ax.plot(a * 1e6, pick["effective_force_n"] / 1e3, "s-", ms=3, label="effective (RMS of Q−Q0)")
     ax.plot(a * 1e6, pick["min_force_n"] / 1e3, "^-", ms=3, label="minimum")
@@ -157,7 +147,7 @@ def plot_spectrum_ratio(frequency_hz: np.ndarray, ratio: np.ndarray, ax: Axes | 
         Frequencies to mark with vertical lines (e.g. the carrier harmonics).
     title : str
     """
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 4.2))
     ax.semilogy(frequency_hz, ratio, "o", ms=3, color="C0")
     ax.axhline(1.0, color="0.4", lw=0.8)
     for f in marks_hz:
@@ -167,23 +157,3 @@ def plot_spectrum_ratio(frequency_hz: np.ndarray, ratio: np.ndarray, ax: Axes | 
     ax.set_title(title or "Ratio of contact-force spectra")
     ax.grid(True, which="both", alpha=0.3)
     return ax
-
-
-def save_figure(ax: Axes, path: str | Path, dpi: int = 130) -> Path:
-    """Save the figure holding ``ax`` as PNG at ``path``, atomically, and close it.
-
-    Works for figures made with or without pyplot; returns the path.
-    """
-    import sys
-
-    from wheelrail.io import atomic_path
-
-    fig = ax.get_figure(root=True)
-    assert fig is not None
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=dpi, format="png")
-    if "matplotlib.pyplot" in sys.modules:  # pyplot keeps its figures alive until closed
-        import matplotlib.pyplot as plt
-
-        plt.close(fig)
-    return Path(path)

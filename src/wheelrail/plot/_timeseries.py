@@ -7,21 +7,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from wheelrail.plot._common import new_axes, save_figure
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
     from wheelrail.solve import Simulation
-
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is not None:
-        return ax
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt.figure(figsize=(7.0, 3.6), layout="constrained").add_subplot()
 
 
 def _window(sim: Simulation) -> tuple[np.ndarray, Any]:
@@ -37,7 +28,7 @@ def _mark_sleepers(ax: Axes, x: np.ndarray, d: float) -> None:
 
 def plot_displacements(sim: Simulation, ax: Axes | None = None) -> Axes:
     """Wheel and rail displacement under the wheel over the analysed bays (Fig. 3.2a)."""
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 3.6))
     sel, ds = _window(sim)
     x = ds["position"].values[sel]
     ax.plot(x, ds["wheel_displacement"].values[sel] * 1e3, label="wheel $z_w$")
@@ -56,7 +47,7 @@ def plot_displacements(sim: Simulation, ax: Axes | None = None) -> Axes:
 
 def plot_contact_force(sim: Simulation, ax: Axes | None = None) -> Axes:
     """Contact force over the analysed bays with the sleepers marked (Fig. 3.2b)."""
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 3.6))
     sel, ds = _window(sim)
     x = ds["position"].values[sel]
     ax.plot(x, ds["contact_force"].values[sel] / 1e3, color="C3")
@@ -72,7 +63,7 @@ def plot_contact_force(sim: Simulation, ax: Axes | None = None) -> Axes:
 
 def plot_spectrum(sim: Simulation, ax: Axes | None = None) -> Axes:
     """Amplitude spectrum of Q over one period (Fig. 3.2c)."""
-    ax = _axes(ax)
+    ax = new_axes(ax, (7.0, 3.6))
     h = sim.summary["harmonics"]
     f = np.array([e["frequency_hz"] for e in h])
     a = np.array([e["amplitude_n"] for e in h])
@@ -88,22 +79,7 @@ def plot_spectrum(sim: Simulation, ax: Axes | None = None) -> Axes:
 
 def plot_simulation(sim: Simulation, out_dir: str | Path) -> list[Path]:
     """Write ``displacements.png``, ``contact_force.png`` and ``spectrum.png`` to ``out_dir``."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from wheelrail.io import atomic_path
-
     out = Path(out_dir)
-    paths = []
-    for name, fn in (("displacements", plot_displacements),
-                     ("contact_force", plot_contact_force), ("spectrum", plot_spectrum)):
-        fig = fn(sim).get_figure(root=True)
-        assert fig is not None
-        path = out / f"{name}.png"
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, dpi=130, format="png")
-        plt.close(fig)
-        paths.append(path)
-    return paths
+    return [save_figure(fn(sim), out / f"{name}.png")
+            for name, fn in (("displacements", plot_displacements),
+                             ("contact_force", plot_contact_force), ("spectrum", plot_spectrum))]
